@@ -13,7 +13,10 @@ impact under the typical uncertainties (:data:`apogee.inputs.dispersion.TYPICAL`
 Tables:
 
 1. ``dispersion(rocket, members=N)`` warm, in memory and to a Zarr store (``store=``), best of
-   ``--repeats``: wall time and members/s; ``statistics(ds)``'s time.
+   ``--repeats``: wall time and members/s; ``statistics(ds)``'s time; with its default model
+   (the fast model: docs/model.md) and with the full 6-DOF (``--model 6dof``), and the two
+   against each other on the same members: the cost, the impact statistics, each member's
+   landing and apogee.
 2. Per member, solve_ivp (:mod:`baseline`, RK45, the same right-hand side and tolerances) on
    the first ``--baseline`` members of the same draw, against the kernel on the same members:
    per-member cost, the ratio, and how far apart the impact points are. RocketPy's MonteCarlo
@@ -68,6 +71,8 @@ WIND = TableWind(altitude_m=(0.0, 500.0, 2000.0, 6000.0, 12000.0),
                  from_deg=(250.0, 260.0, 275.0, 285.0, 290.0))
 PEER = PEER_FLIGHTS / "prometheus" / "rocket.toml"
 SEED = 2024
+#: The full 6-DOF for every member (``--model 6dof``), against the default fast model.
+FULL = SolverOptions(until="impact", model="6dof")
 
 MEMORY = """
 import re, sys, tempfile, time, tracemalloc
@@ -113,26 +118,62 @@ def rockets() -> dict:
     return out
 
 
-def time_dispersion(rocket, members, repeats):
-    dispersion(rocket, members=200, seed=SEED)  # warm
-    wall, ds = best_of(repeats, lambda: dispersion(rocket, members=members, seed=SEED))
+def time_dispersion(rocket, members, repeats, options=None):
+    """Timings of ``dispersion(rocket, members=members)`` with ``options`` (None: its
+    default, the fast model), and the members' statistics."""
+    def run(**kw):
+        return dispersion(rocket, members=members, seed=SEED, options=options, **kw)
+
+    dispersion(rocket, members=200, seed=SEED, options=options)  # warm
+    wall, ds = best_of(repeats, run)
     threads = numba.get_num_threads()
     numba.set_num_threads(1)
     try:
-        wall_1, _ = best_of(repeats, lambda: dispersion(rocket, members=members, seed=SEED))
+        wall_1, _ = best_of(repeats, run)
     finally:
         numba.set_num_threads(threads)
     tmp = Path(tempfile.mkdtemp())
     try:
         counter = iter(range(10**6))
-        store_wall, _ = best_of(repeats, lambda: dispersion(
-            rocket, members=members, seed=SEED, store=tmp / f"mc{next(counter)}.zarr"))
+        store_wall, _ = best_of(repeats, lambda: run(store=tmp / f"mc{next(counter)}.zarr"))
     finally:
         shutil.rmtree(tmp)
     stats_wall, stats = best_of(repeats, lambda: statistics(ds))
     aoa = np.nanpercentile(ds.max_angle_of_attack.values, [50, 99])  # already in deg
     return {"wall": wall, "wall_1": wall_1, "store_wall": store_wall, "stats_wall": stats_wall,
-            "stats": stats, "aoa": aoa}
+            "stats": stats, "aoa": aoa, "ds": ds}
+
+
+def model_rows(timing: dict, full: dict) -> None:
+    """The fast model (the default) against ``--model 6dof`` on the same members: cost per
+    member, steps, and how far apart the statistics and the members' landings are."""
+    print("\nThe fast model (dispersion's default) against the full 6-DOF "
+          "(`options=SolverOptions(until=\"impact\", model=\"6dof\")`, `--model 6dof`), the "
+          "same members:")
+    print("| rocket | members trimmed | 6-DOF / fast, threads | 6-DOF / fast, 1 thread | "
+          "mean impact apart [m] (mean's sampling error) | impact std N / E, fast / 6-DOF - 1 "
+          "| CEP, fast / 6-DOF - 1 | member landings apart, median / p95 / worst [m] | "
+          "apogee, worst relative | the run's own check (12 members): worst impact [m] |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for name, t in timing.items():
+        f, g = t["stats"], full[name]["stats"]
+        fast_ds, full_ds = t["ds"], full[name]["ds"]
+        b, a = f["bodies"]["rocket"], g["bodies"]["rocket"]
+        shift = np.hypot(b["mean_north_m"] - a["mean_north_m"],
+                         b["mean_east_m"] - a["mean_east_m"])
+        sampling = np.hypot(a["std_north_m"], a["std_east_m"]) / np.sqrt(f["flown"])
+        apart = np.hypot(fast_ds.impact_north.values - full_ds.impact_north.values,
+                         fast_ds.impact_east.values - full_ds.impact_east.values)
+        apogee = np.nanmax(np.abs(fast_ds.apogee.values / full_ds.apogee.values - 1.0))
+        check = f["model"]["check"] or {}
+        worst = check.get("worst_impact_distance_m")
+        print(f"| {name} | {f['model']['trimmed_members']:,} | "
+              f"{full[name]['wall'] / t['wall']:.2f}x | {full[name]['wall_1'] / t['wall_1']:.2f}x"
+              f" | {shift:.1f} ({sampling:.1f}) | {b['std_north_m'] / a['std_north_m'] - 1:+.2%} "
+              f"/ {b['std_east_m'] / a['std_east_m'] - 1:+.2%} | {b['cep_m'] / a['cep_m'] - 1:+.2%}"
+              f" | {np.nanmedian(apart):.1f} / {np.nanpercentile(apart, 95):.1f} / "
+              f"{np.nanmax(apart):.1f} | {apogee:.1e} | "
+              f"{'-' if worst is None else f'{worst:.1f}'} |")
 
 
 def baseline_members(rocket, n):
@@ -207,6 +248,8 @@ def main(argv=None):
 
     flown = rockets()
     timing = {name: time_dispersion(r, args.members, args.repeats) for name, r in flown.items()}
+    full = {name: time_dispersion(r, args.members, args.repeats, FULL)
+            for name, r in flown.items()}
     base = {name: baseline_members(r, args.baseline) for name, r in flown.items()}
     weighting = {}
     for name, rocket in flown.items():
@@ -238,7 +281,8 @@ def main(argv=None):
           "members/s | to a Zarr store [s] | members/s | statistics() [s] | apogee mean [m] | "
           "impact std N / E [m] | max angle of attack p50 / p99 [deg] | flown |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
-    for name, t in timing.items():
+    for name, t in [(f"{n}, fast", t) for n, t in timing.items()] + [
+            (f"{n}, 6-DOF", t) for n, t in full.items()]:
         s = t["stats"]
         print(f"| {name} | {args.members:,} | {t['wall']:.2f} | {args.members / t['wall']:,.0f} |"
               f" {t['wall_1']:.2f} | {args.members / t['wall_1']:,.0f} |"
@@ -247,6 +291,8 @@ def main(argv=None):
               f"{s['impact_std_north_m']:,.0f} / {s['impact_std_east_m']:,.0f} | "
               f"{t['aoa'][0]:.1f} / {t['aoa'][1]:.1f} | {s['flown']:,} |")
 
+    model_rows(timing, full)
+
     a = statistics(aligned)
     aoa = np.nanpercentile(aligned.max_angle_of_attack.values, [50, 99])  # already in deg
     print(f"\nHEROS 3, the same draw without the thrust misalignment (1,000 members): impact "
@@ -254,14 +300,15 @@ def main(argv=None):
           f"angle of attack p50 / p99 {aoa[0]:.1f} / {aoa[1]:.1f} deg, flown {a['flown']:,} "
           f"of 1,000")
 
-    print(f"\nPer member, the first {args.baseline} members of the same draw:")
+    print(f"\nPer member, the first {args.baseline} members of the same draw, the full 6-DOF "
+          f"(the kernel's per-member time from the --model 6dof run above):")
     print(f"| rocket | kernel, {threads} threads [ms/member] | kernel, 1 thread [ms/member] | "
           "solve_ivp RK45 [ms/member] | solve_ivp / kernel (threads, 1 thread) | mean RHS "
           "evaluations, solve_ivp | largest impact-point difference [m] | impact range [m] |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|")
-    for name, (kernel, flights, wall) in base.items():
-        per_kernel = timing[name]["wall"] / args.members
-        per_kernel_1 = timing[name]["wall_1"] / args.members
+    for name, (kernel, flights, wall) in base.items():  # the 6-DOF's right-hand side both
+        per_kernel = full[name]["wall"] / args.members
+        per_kernel_1 = full[name]["wall_1"] / args.members
         per_base = wall / len(flights)
         north = np.array([f["impact_north"] for f in flights])
         east = np.array([f["impact_east"] for f in flights])
@@ -278,16 +325,17 @@ def main(argv=None):
     else:
         mc, name = rocketpy["mc"], "Prometheus (peer flight)"
         per = mc["wall"] / max(mc["members"], 1)
-        per_kernel = timing[name]["wall"] / args.members
-        per_kernel_1 = timing[name]["wall_1"] / args.members
         print(f"\nRocketPy {rocketpy['version']} MonteCarlo, Prometheus to impact with the same "
               f"wind, {mc['members']} members (see benchmarks/rocketpy_models.py); "
               f"{rocketpy_note}:")
         print(f"| run | members | wall [s] | s/member | RocketPy / ours, {threads} threads | "
               f"RocketPy / ours, 1 thread |\n|---|---:|---:|---:|---:|---:|")
-        print(f"| RocketPy MonteCarlo.simulate, serial | {mc['members']} | {mc['wall']:.2f} | "
-              f"{per:.3f} | "
-              f"{per / per_kernel:,.0f}x | {per / per_kernel_1:,.0f}x |")
+        for label, t in (("ours, the fast model (the default)", timing[name]),
+                         ("ours, --model 6dof", full[name])):
+            per_kernel, per_kernel_1 = t["wall"] / args.members, t["wall_1"] / args.members
+            print(f"| RocketPy MonteCarlo.simulate, serial, against {label} | {mc['members']} | "
+                  f"{mc['wall']:.2f} | {per:.3f} | {per / per_kernel:,.0f}x | "
+                  f"{per / per_kernel_1:,.0f}x |")
         print(f"| RocketPy one nominal Flight to impact | 1 | {rocketpy['nominal_wall']:.3f} | "
               f"{rocketpy['nominal_wall']:.3f} | | |")
         print(f"(building RocketPy's stochastic models before the run: {mc['setup']:.2f} s, "

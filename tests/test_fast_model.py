@@ -103,11 +103,53 @@ def test_the_full_6dof_never_switches_and_the_paper_vehicle_never_trims():
     assert np.array_equal(a, b, equal_nan=True)
 
 
-def test_flying_to_impact_is_the_full_6dof_whatever_the_model():
-    params, bank = predicted_rows(DESIGNS[:2])
-    a = run_kernel(params, bank, FULL.replace(until="impact"))
-    b = run_kernel(params, bank, FAST.replace(until="impact"))
-    assert np.array_equal(a, b, equal_nan=True)
+def test_flying_to_impact_the_fast_model_lands_where_the_6dof_does():
+    # To impact the trimmed point mass flies on past the apogee to the ground (no canopy on
+    # these designs: a ballistic fall). Measured: within 1.4 % of the range (19 m of
+    # 1.36 km; 68 m of 72 km) at a twentieth of the steps.
+    params, bank = predicted_rows()
+    full = run_kernel(params, bank, FULL.replace(until="impact"))
+    fast = run_kernel(params, bank, FAST.replace(until="impact"))
+    assert (full[:, L.STATUS] == L.OK).all() and (fast[:, L.STATUS] == L.OK).all()
+    assert np.isfinite(fast[:, L.TRIM_TIME]).all()
+    assert np.abs(fast[:, L.APOGEE] / full[:, L.APOGEE] - 1.0).max() < 5e-3
+    distance = np.hypot(fast[:, L.IMPACT_NORTH] - full[:, L.IMPACT_NORTH],
+                        fast[:, L.IMPACT_EAST] - full[:, L.IMPACT_EAST])
+    reach = np.hypot(full[:, L.IMPACT_NORTH], full[:, L.IMPACT_EAST])
+    assert (distance < 0.02 * reach).all(), distance / reach
+    np.testing.assert_allclose(fast[:, L.IMPACT_SPEED], full[:, L.IMPACT_SPEED], rtol=0.01)
+    assert fast[:, L.STEPS].sum() < 0.2 * full[:, L.STEPS].sum()
+
+
+def test_under_a_canopy_the_fast_model_descends_as_the_6dof_does():
+    # Deployed at the apogee, both descend as the same point mass: the landing differs only
+    # by where the ascent left it.
+    params, bank = predicted_rows(DESIGNS[:4])
+    params[:, L.DROGUE_DRAG_AREA] = 1.5
+    full = run_kernel(params, bank, FULL.replace(until="impact"))
+    fast = run_kernel(params, bank, FAST.replace(until="impact"))
+    assert (full[:, L.STATUS] == L.OK).all() and (fast[:, L.STATUS] == L.OK).all()
+    assert np.isfinite(fast[:, L.TRIM_TIME]).all() and np.isfinite(fast[:, L.DEPLOY_TIME]).all()
+    apart = np.hypot(fast[:, L.APOGEE_NORTH] - full[:, L.APOGEE_NORTH],
+                     fast[:, L.APOGEE_EAST] - full[:, L.APOGEE_EAST])
+    distance = np.hypot(fast[:, L.IMPACT_NORTH] - full[:, L.IMPACT_NORTH],
+                        fast[:, L.IMPACT_EAST] - full[:, L.IMPACT_EAST])
+    assert (distance < apart + 0.005 * full[:, L.APOGEE]).all()
+    np.testing.assert_allclose(fast[:, L.IMPACT_TIME], full[:, L.IMPACT_TIME], rtol=0.01)
+
+
+def test_a_misaligned_thrust_is_flown_in_the_6dof_to_burnout():
+    params, bank = predicted_rows(DESIGNS[:4])
+    aligned = run_kernel(params, bank, FAST)
+    params[:, L.MISALIGNMENT] = np.radians(0.1)
+    full = run_kernel(params, bank, FULL)
+    fast = run_kernel(params, bank, FAST)
+    assert (fast[:, L.STATUS] == L.OK).all()
+    assert (aligned[:, L.TRIM_TIME] < aligned[:, L.BURNOUT_TIME]).any()  # earlier, aligned
+    assert (fast[:, L.TRIM_TIME] >= fast[:, L.BURNOUT_TIME]).all()
+    for column in (L.BURNOUT_TIME, L.BURNOUT_ALTITUDE, L.BURNOUT_SPEED):
+        assert np.array_equal(fast[:, column], full[:, column], equal_nan=True)  # one 6-DOF
+    assert np.abs(fast[:, L.APOGEE] / full[:, L.APOGEE] - 1.0).max() < 5e-3
 
 
 def test_the_domain_records_the_model_of_each_design_and_its_check():

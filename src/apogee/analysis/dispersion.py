@@ -30,6 +30,7 @@ from apogee.simulation.columns import figures
 from apogee.simulation.options import SolverOptions
 from apogee.simulation.simulate import as_rocket, run_kernel
 from apogee.simulation.status import FLAG_MEANINGS, STATUS_NAMES
+from apogee.sweep import fast_check
 from apogee.sweep.memory import check_memory
 from apogee.sweep.orchestrate import check_chunk_size, fly_grid
 from apogee.sweep.sample import INPUTS, MAX_MEMBERS, MemberGrid
@@ -44,7 +45,7 @@ RESULTS = (
     "motor_section_impact_east", "motor_section_impact_speed", "apogee_latitude",
     "apogee_longitude", "impact_latitude", "impact_longitude", "motor_section_impact_latitude",
     "motor_section_impact_longitude", "min_static_margin", "min_static_margin_mach",
-    "min_flutter_margin",
+    "min_flutter_margin", "trim_time",
 )
 #: The falling bodies: (name in the output, north variable, east variable).
 BODIES = (("rocket", "impact_north", "impact_east"),
@@ -90,6 +91,9 @@ def empty_members(grid: MemberGrid, options: SolverOptions, chunks=None) -> xr.D
     attrs = {"title": "apogee Monte Carlo dispersion", "source": f"apogee {__version__}",
              "history": f"{datetime.datetime.now(datetime.UTC):%Y-%m-%dT%H:%M:%SZ} dispersion",
              "Conventions": "CF-1.10", **grid.attrs(), **options.to_attrs()}
+    if options.model == "fast":
+        attrs.update(fast_check.compare(*grid.params_of(fast_check.spread(grid.size)),
+                                        options, what="members"))
     return xr.Dataset(data, coords={"member": ("member", np.arange(grid.size),
                                                {"long_name": "member index"})}, attrs=attrs)
 
@@ -110,7 +114,10 @@ def dispersion(rocket, spec: DispersionSpec | None = None, *, members: int = 100
         Member ``i`` is drawn from (seed, i): the same members in one process, resumed, or
         on Dask, whatever ``chunk_size``.
     options : SolverOptions, optional
-        To impact by default.
+        To impact with the fast model by default (docs/model.md, "The fast model": the
+        6-DOF until burnout and the attitude has settled, then a trimmed point mass; each
+        member's ``trim_time``, and the ``fast_model_check_*`` attributes of a sample flown
+        both ways); ``SolverOptions(until="impact", model="6dof")`` flies the full 6-DOF.
     store, scheduler, workers, chunk_size, progress, on_chunk
         As for :func:`apogee.sweep.domain.design_domain`.
     """
@@ -118,7 +125,7 @@ def dispersion(rocket, spec: DispersionSpec | None = None, *, members: int = 100
     spec = spec if spec is not None else DispersionSpec.typical_values()
     if not isinstance(spec, DispersionSpec):
         raise InputError("spec", type(spec).__name__, "an apogee DispersionSpec")
-    options = options or SolverOptions(until="impact")
+    options = options or SolverOptions(until="impact", model="fast")
     check_chunk_size(chunk_size)
     grid = MemberGrid(rocket, spec, members, seed)
     if grid.size > MAX_MEMBERS and not force:
@@ -131,6 +138,21 @@ def dispersion(rocket, spec: DispersionSpec | None = None, *, members: int = 100
                   chunk_size=chunk_size, store=store, scheduler=scheduler, workers=workers,
                   progress=progress, on_chunk=on_chunk, desc="dispersion", unit="member")
     return with_places(ds, rocket.launch)
+
+
+def _model(ds: xr.Dataset, ok: np.ndarray) -> dict:
+    """The model that flew the members: its name, how many members the fast model's trimmed
+    point mass took on, and its check on a sample (``fast_model_check_*``, None without)."""
+    trim = np.asarray(ds.trim_time.values, float) if "trim_time" in ds else np.full(ok.shape,
+                                                                                    np.nan)
+    check = {key[len("fast_model_check_"):]: ds.attrs.get(key) for key in (
+        "fast_model_check_members", "fast_model_check_trimmed",
+        "fast_model_check_median_difference", "fast_model_check_worst_difference",
+        "fast_model_check_median_impact_distance_m", "fast_model_check_worst_impact_distance_m")}
+    return {"name": ds.attrs.get("solver_model", "6dof"),
+            "trimmed_members": int((ok & np.isfinite(trim)).sum()),
+            "check": {k: _number(v) if isinstance(v, float) else v for k, v in check.items()}
+            if ds.attrs.get("fast_model_check_members") is not None else None}
 
 
 def with_places(ds: xr.Dataset, launch) -> xr.Dataset:
@@ -246,6 +268,7 @@ def statistics(ds: xr.Dataset, *, probabilities=PROBABILITIES, confidence: float
     out["min_flutter_margin_least"] = _number(np.nanmin(flutter)) if f else None
     out["min_flutter_margin_p01"] = _number(f.percentiles[0].value) if f else None
     out["min_flutter_margin_p50"] = _number(f.percentiles[1].value) if f else None
+    out["model"] = _model(ds, ok)
     out["confidence"] = confidence
     out["members_needed_99_73"] = st.members_needed(0.9973, confidence)
     out["bodies"] = {}

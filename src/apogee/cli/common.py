@@ -19,8 +19,8 @@ def add_solver_options(group, *, until: bool = False, model: str | None = None) 
         group.add_argument("--model", choices=("6dof", "fast"), default=model,
                            help=f"'6dof': the full 6-DOF throughout; 'fast': the 6-DOF until "
                            f"the attitude has settled, then a trimmed point mass where that "
-                           f"holds (a normal-force slope, no lift, no thrust misalignment, "
-                           f"stopping at apogee; docs/model.md) (default {model})")
+                           f"holds (a normal-force slope, no lift, no roll forcing; after burnout "
+                           f"with a thrust misalignment; docs/model.md) (default {model})")
     if until:
         group.add_argument("--until", choices=("apogee", "impact"), default="apogee",
                            help="stop at apogee (default) or fly to impact")

@@ -48,7 +48,7 @@ def add_parser(sub) -> None:
     m.add_argument("--factor-of-safety", default="1.5",
                    help="the structural margin's factor of safety with --survival (default 1.5)")
     o = p.add_argument_group("run and output")
-    add_solver_options(o, until=False)
+    add_solver_options(o, until=False, model="fast")
     o.add_argument("--output", help="the members: mc.nc (NetCDF) or mc.zarr")
     o.add_argument("--plot", help="landing map with impact points and ellipses (PNG)")
     o.add_argument("--histogram", help="apogee histogram (PNG)")
@@ -322,6 +322,7 @@ def format_statistics(s: dict) -> str:
         lines.append(f"Flutter   least flutter margin {s['min_flutter_margin_least']:.2f} of all "
                      f"members; 1 % {s['min_flutter_margin_p01']:.2f}, median "
                      f"{s['min_flutter_margin_p50']:.2f}")
+    lines.append(_model_line(s.get("model")))
     for name, p in s.get("survival", {}).items():
         lines.append(f"Breaks    {name}: {100 * p['probability']:.1f} % of "
                      f"{p['members_judged']:,} members ({100 * p['confidence']:g} % interval "
@@ -331,3 +332,20 @@ def format_statistics(s: dict) -> str:
                  + (f" (this run has {s['members']:,})" if s["members"] < s["members_needed_99_73"]
                     else ""))
     return "\n".join(lines)
+
+
+def _model_line(model: dict | None) -> str:
+    """Which model flew the members and, for the fast model, its check against the 6-DOF."""
+    if not model or model["name"] != "fast":
+        return "Model     the full 6-DOF for every member"
+    line = (f"Model     fast: the 6-DOF until the attitude settles, then a trimmed point mass; "
+            f"{model['trimmed_members']:,} members taken on")
+    c = model["check"]
+    if c and c["trimmed"]:
+        line += (f"\n          check, {c['trimmed']} of {c['members']} sampled members also "
+                 f"flown in the full 6-DOF: apogee within {100 * c['worst_difference']:.2g} %")
+        if c.get("worst_impact_distance_m") is not None:
+            line += (f", impact point within {c['worst_impact_distance_m']:,.0f} m (median "
+                     f"{c['median_impact_distance_m']:,.0f} m)")
+        line += "; --model 6dof flies the full 6-DOF throughout"
+    return line

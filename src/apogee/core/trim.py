@@ -16,8 +16,9 @@ The switch is made at an accepted point after rail exit, once the body follows i
 it follows changes slowly against: :func:`follows`) and the oscillation's amplitude,
 sqrt(alpha_t^2 + ((q^2 + r^2) / omega_n^2)), is below :data:`SETTLED_ANGLE`, and only where
 the trimmed flight is the 6-DOF's limit: a normal-force slope (a static margin that restores),
-no lift coefficient, no thrust misalignment, no roll forcing (core/roll.py tracks the
-roll-pitch resonance in the 6-DOF), a flight that stops at its apogee.
+no lift coefficient, no roll forcing (core/roll.py tracks the roll-pitch resonance in the
+6-DOF), and with a thrust misalignment only after burnout. Flying to impact, the trimmed point
+mass flies on to the ground or to the canopy's deployment (docs/model.md, "To impact").
 """
 
 from __future__ import annotations
@@ -30,10 +31,10 @@ from apogee.core.flight_condition import condition, total_angle_of_attack
 from apogee.core.jit import kernel
 from apogee.core.layout import (CNA_SCALE, CNA_TABLE, DIAMETER, EARTH_RADIUS_PAD,
                                 LIFT_COEFFICIENT, PITCH_DAMPING,
-                                MISALIGNMENT, MODEL_FAST, N_STATES, OPT_MODEL, OPT_STOP_AT,
+                                MISALIGNMENT, MODEL_FAST, N_STATES, OPT_MODEL,
                                 PH_BURNING, PH_HELD, PH_POINT_MASS, PH_RAIL, PH_TRIMMED, POS_D,
                                 POS_E, POS_N, QUAT_0, RATE_Q, RATE_R, REF_AREA,
-                                ROLL_FORCING_TABLE, STOP_APOGEE, VEL_U, VEL_V, VEL_W)
+                                ROLL_FORCING_TABLE, VEL_U, VEL_V, VEL_W)
 from apogee.core.propulsion import mass, thrust_at_altitude
 from apogee.core.quaternion import rotation_matrix
 
@@ -53,10 +54,11 @@ _NOT_TRIMMABLE = PH_RAIL | PH_HELD | PH_POINT_MASS | PH_TRIMMED
 
 @kernel()
 def applies(prm, opts):
-    """Whether the fast model may take this flight on (a flag, 0.0 or 1.0)."""
-    ok = (opts[OPT_MODEL] == MODEL_FAST and opts[OPT_STOP_AT] == STOP_APOGEE
+    """Whether the fast model may take this flight on (a flag, 0.0 or 1.0); with a thrust
+    misalignment, after burnout (:func:`attitude`)."""
+    ok = (opts[OPT_MODEL] == MODEL_FAST
           and prm[CNA_TABLE] >= 0.0 and prm[LIFT_COEFFICIENT] == 0.0
-          and prm[MISALIGNMENT] == 0.0 and prm[ROLL_FORCING_TABLE] < 0.0)
+          and prm[ROLL_FORCING_TABLE] < 0.0)
     return 1.0 if ok else 0.0
 
 
@@ -78,10 +80,12 @@ def follows(omega, speed, along, g):
 @kernel()
 def attitude(t, y, prm, bank, phase):
     """``(follows, amplitude)`` of the 6-DOF state ``y`` at time ``t`` in ``phase``: whether
-    the body follows its velocity (:func:`follows`; never on the rail, held or already
-    trimmed) and the pitch oscillation's amplitude sqrt(alpha_t^2 + (q^2 + r^2) / omega_n^2)
+    the body follows its velocity (:func:`follows`; never on the rail, held, already
+    trimmed, or burning with a misaligned thrust) and the pitch oscillation's amplitude sqrt(alpha_t^2 + (q^2 + r^2) / omega_n^2)
     [rad] (inf where it does not follow)."""
     if phase & _NOT_TRIMMABLE:
+        return False, math.inf
+    if phase & PH_BURNING and prm[MISALIGNMENT] != 0.0:
         return False, math.inf
     rot = rotation_matrix(y[6], y[7], y[8], y[9])
     ua, va, wa, speed, mach, qbar, rho = condition(y, rot, prm, bank, False)
