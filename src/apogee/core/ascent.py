@@ -155,7 +155,7 @@ def ascent_step(run, y, prm, bank, opts, atol, out, counts, k, kl, ytmp, ynew, y
             on_mark = on_mark and c == h
             h, inner = c, located
             ax, ay, az, end = take_located(t, h, prm, bank, phase, k, kl, ynew, yloc,
-                                          point_masses)
+                                           point_masses)
     event, g_end, span, c, located, stop, converged = detect(run, t, y, h, prm, bank, phase,
                                                             burning, out, k, kl, ytmp, ynew,
                                                             yloc, point_masses)
@@ -169,7 +169,7 @@ def ascent_step(run, y, prm, bank, opts, atol, out, counts, k, kl, ytmp, ynew, y
         on_mark = on_mark and c == h
         h, inner = c, located
         ax, ay, az, end = take_located(t, h, prm, bank, phase, k, kl, ynew, yloc,
-                                          point_masses)
+                                       point_masses)
     if record:
         n_rec = record_step(n_rec, t, h, y, k, phase, rec)
     update_maxima(run, t, h, y, prm, bank, phase, k, kl, ytmp, ynew, ax, ay, az, inner, end,

@@ -136,7 +136,7 @@ def step_maxima(h, y, ynew, k, prm, bank, ytmp, start, end, maxima, point_masses
     down = ynew[VEL_U] * k[6, VEL_U] + ynew[VEL_V] * k[6, VEL_V] + ynew[VEL_W] * k[6, VEL_W]
     if up > 0.0 and down < 0.0:
         speed = max(speed, peak(0, 0.0, 1.0, 0.0, h, y, k, prm, bank, 0, ytmp, ytmp,
-                                   point_masses))
+                                point_masses))
     mach = max(maxima[1], end[1])
     q = max(maxima[2], end[2])
     q_at = 1.0 if end[2] > maxima[2] else -1.0
