@@ -118,30 +118,43 @@ def rockets() -> dict:
     return out
 
 
-def time_dispersion(rocket, members, repeats, options=None):
-    """Timings of ``dispersion(rocket, members=members)`` with ``options`` (None: its
-    default, the fast model), and the members' statistics."""
-    def run(**kw):
+def time_dispersion(rocket, members, repeats):
+    """Timings of ``dispersion(rocket, members=members)`` with its default (the fast model)
+    and with :data:`FULL` (the full 6-DOF), the two taken in turn in every repeat (the best of
+    ``repeats`` each: a ratio of the two is of one stretch of the machine's load), and each
+    model's members and statistics. Returns ``(fast, full)``, dicts of the same keys."""
+    models = {"fast": None, "6dof": FULL}
+    out = {m: {"wall": np.inf, "wall_1": np.inf, "store_wall": np.inf} for m in models}
+
+    def run(options, **kw):
         return dispersion(rocket, members=members, seed=SEED, options=options, **kw)
 
-    dispersion(rocket, members=200, seed=SEED, options=options)  # warm
-    wall, ds = best_of(repeats, run)
+    for options in models.values():
+        dispersion(rocket, members=200, seed=SEED, options=options)  # warm
     threads = numba.get_num_threads()
-    numba.set_num_threads(1)
-    try:
-        wall_1, _ = best_of(repeats, run)
-    finally:
-        numba.set_num_threads(threads)
     tmp = Path(tempfile.mkdtemp())
+    counter = iter(range(10**6))
     try:
-        counter = iter(range(10**6))
-        store_wall, _ = best_of(repeats, lambda: run(store=tmp / f"mc{next(counter)}.zarr"))
+        for _ in range(repeats):
+            for m, options in models.items():
+                wall, out[m]["ds"] = best_of(1, lambda: run(options))
+                numba.set_num_threads(1)
+                try:
+                    wall_1, _ = best_of(1, lambda: run(options))
+                finally:
+                    numba.set_num_threads(threads)
+                store_wall, _ = best_of(1, lambda: run(
+                    options, store=tmp / f"mc{next(counter)}.zarr"))
+                for key, value in (("wall", wall), ("wall_1", wall_1),
+                                   ("store_wall", store_wall)):
+                    out[m][key] = min(out[m][key], value)
     finally:
         shutil.rmtree(tmp)
-    stats_wall, stats = best_of(repeats, lambda: statistics(ds))
-    aoa = np.nanpercentile(ds.max_angle_of_attack.values, [50, 99])  # already in deg
-    return {"wall": wall, "wall_1": wall_1, "store_wall": store_wall, "stats_wall": stats_wall,
-            "stats": stats, "aoa": aoa, "ds": ds}
+    for t in out.values():
+        ds = t["ds"]
+        t["stats_wall"], t["stats"] = best_of(repeats, lambda: statistics(ds))
+        t["aoa"] = np.nanpercentile(ds.max_angle_of_attack.values, [50, 99])  # in deg
+    return out["fast"], out["6dof"]
 
 
 def model_rows(timing: dict, full: dict) -> None:
@@ -247,9 +260,9 @@ def main(argv=None):
     args = parser.parse_args(argv)
 
     flown = rockets()
-    timing = {name: time_dispersion(r, args.members, args.repeats) for name, r in flown.items()}
-    full = {name: time_dispersion(r, args.members, args.repeats, FULL)
-            for name, r in flown.items()}
+    both = {name: time_dispersion(r, args.members, args.repeats) for name, r in flown.items()}
+    timing = {name: fast for name, (fast, _) in both.items()}
+    full = {name: six for name, (_, six) in both.items()}
     base = {name: baseline_members(r, args.baseline) for name, r in flown.items()}
     weighting = {}
     for name, rocket in flown.items():
