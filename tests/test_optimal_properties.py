@@ -87,3 +87,21 @@ def test_tightening_a_limit_never_raises_the_optimum(design, q, tighter):
     tight = optimal_thrust(from_rocket(design, max_dynamic_pressure=q * tighter))
     note(f"{loose.apogee:.1f} m at {q:.0f} Pa, {tight.apogee:.1f} m at {q * tighter:.0f} Pa")
     assert tight.apogee <= loose.apogee * (1.0 + SOLVER)
+
+
+@settings(max_examples=200, deadline=None)
+@given(excess=st.floats(1e-12, 10.0), error=st.floats(-1e-5, 1e-5))
+def test_a_limit_passed_never_reads_as_zero_and_no_error_as_minus_zero(excess, error):
+    """A flown programme on its limit passes it by the collocation's tolerance between its
+    points (1.7e-5 of 60 kPa on HEROS 3): the text says by how much, never "by 0.00 %"; an
+    apogee error that rounds to zero is "+0.000 %", never "-0.000 %"."""
+    from apogee.optimal.summary import broken_text, excess_text, signed_percent
+
+    text = excess_text(excess)
+    assert float(text.split()[0]) > 0.0
+    assert float(text.split()[0]) == pytest.approx(100 * excess, rel=0.05 if excess < 1e-4
+                                                   else 0.01 / (100 * excess) + 1e-9)
+    assert "by 0.00 %" not in broken_text({"max_dynamic_pressure": excess},
+                                          {"max_dynamic_pressure": 60e3})
+    assert not signed_percent(error).startswith("-0.000")
+    assert float(signed_percent(error)[:-2]) == pytest.approx(100 * error, abs=5e-4)

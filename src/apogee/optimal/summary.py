@@ -24,11 +24,24 @@ def limit_text(name: str, bound: float) -> str:
             "max_mach": f"Mach <= {bound:g}", "max_thrust": f"T <= {bound / 1e3:.4g} kN"}[name]
 
 
+def excess_text(excess: float) -> str:
+    """A relative excess [1] as a percentage that never reads as zero: ``0.27 %``, and two
+    significant figures below 0.01 % (``0.0031 %``: a programme flown on its limit passes it
+    by the collocation's tolerance between its points)."""
+    percent = 100.0 * excess
+    return f"{percent:.2f} %" if percent >= 0.01 else f"{percent:.2g} %"
+
+
+def signed_percent(fraction: float, digits: int = 3) -> str:
+    """``+0.123 %`` of a fraction [1], with no negative zero (``-0.000 %``)."""
+    return f"{round(100.0 * fraction, digits) + 0.0:+.{digits}f} %"
+
+
 def broken_text(broken: dict, bounds: dict) -> str:
     """``breaks q <= 60 kPa by 0.27 %`` (or ``keeps the limits``)."""
     if not broken:
         return "keeps the limits"
-    return "breaks " + ", ".join(f"{limit_text(n, bounds[n])} by {100 * v:.2f} %"
+    return "breaks " + ", ".join(f"{limit_text(n, bounds[n])} by {excess_text(v)}"
                                  for n, v in broken.items())
 
 
@@ -135,7 +148,7 @@ def format_text(comparison, check=None, shape=None) -> str:
                      f"{p.design_burn_time:.2f} s: {_km(design.apogee)} ({keeps}), "
                      f"{100 * design.apogee / opt.apogee:.1f} % of the optimum")
     if check is not None:
-        flown = [f"apogee {_km(check.apogee)} ({100 * check.apogee_error:+.3f} %)",
+        flown = [f"apogee {_km(check.apogee)} ({signed_percent(check.apogee_error)})",
                  f"max q {check.max_dynamic_pressure / 1e3:.2f} kPa",
                  f"acceleration {check.max_acceleration / STANDARD_GRAVITY:.2f} g"]
         lines.append("Flown     the optimal curve by the 6-DOF kernel: " + ", ".join(flown) +
