@@ -14,6 +14,7 @@ import pytest
 
 from apogee.analysis.dispersion import dispersion, statistics
 from apogee.cli import main
+from apogee.errors import InputError
 from apogee.inputs.wind import TableWind
 from apogee.io.rocket_file import read_rocket
 from apogee.simulation.options import SolverOptions
@@ -36,10 +37,10 @@ def both():
 
 
 def test_the_fast_models_impact_statistics_are_the_6dofs_within_the_sampling_error(both):
-    # Measured on these 1,000 members: the mean impact 19 m downwind of the 6-DOF's on a
-    # spread of 1.4 km rms (the mean's own sampling error at 1,000 members: 43 m), the
-    # standard deviations within 1 %, the apogees within 0.07 %; one member's landing
-    # within 5.4 % of the spread in 95 % of them.
+    # Measured on these 1,000 members: the mean impact 4.3 m from the 6-DOF's on a spread of
+    # 1.4 km rms (the mean's own sampling error at 1,000 members: 43 m), the standard
+    # deviations and the CEP within 0.2 %, the apogees within 0.07 %; one member's landing
+    # within 22 m (1.6 % of the spread) in 95 % of them, 40 m at worst.
     fast, full = both
     assert np.array_equal(fast.status.values, full.status.values)
     assert np.isfinite(fast.trim_time.values).all() and np.isnan(full.trim_time.values).all()
@@ -47,13 +48,40 @@ def test_the_fast_models_impact_statistics_are_the_6dofs_within_the_sampling_err
     a, b = statistics(full)["bodies"]["rocket"], statistics(fast)["bodies"]["rocket"]
     shift = np.hypot(b["mean_north_m"] - a["mean_north_m"], b["mean_east_m"] - a["mean_east_m"])
     rms = np.hypot(a["std_north_m"], a["std_east_m"])
-    sampling = rms / np.sqrt(MEMBERS)
-    assert shift < sampling, (shift, sampling)
+    assert shift < 0.25 * rms / np.sqrt(MEMBERS), (shift, rms)
     for key in ("std_north_m", "std_east_m", "cep_m"):
-        assert b[key] == pytest.approx(a[key], rel=0.03)
+        assert b[key] == pytest.approx(a[key], rel=0.01)
     np.testing.assert_allclose(fast.apogee.values, full.apogee.values, rtol=2e-3)
     apart = np.hypot(fast.impact_north - full.impact_north, fast.impact_east - full.impact_east)
-    assert float(np.percentile(apart, 95)) < 0.08 * rms
+    assert float(np.percentile(apart, 95)) < 0.03 * rms
+
+
+def test_every_flown_rocket_lands_where_the_6dof_lands_it():
+    # The peer flights (tests/data/peer_flights, all without a canopy: ballistic falls), 200
+    # members each in the same wind. Measured: the mean impact at most 0.066 of the spread
+    # (rms) from the 6-DOF's (ndrt_2020: 5.9 m of 90 m; the others 0.037 or less), the 95th
+    # percentile landing 0.10 of it. The trimmed flight hands the body back to the 6-DOF where
+    # it stops following its velocity (near the apogee): trimmed through the apogee instead,
+    # ndrt_2020's mean landed 62 m (0.7 of its spread) downwind of the 6-DOF's.
+    checked = 0
+    for path in sorted(PROMETHEUS.parent.parent.glob("*/rocket.toml")):
+        try:
+            rocket = read_rocket(path).replace(wind=WIND)
+        except InputError:  # valkyrie: an unstable margin, refused unless allowed
+            continue
+        fast = dispersion(rocket, members=200, seed=2024)
+        full = dispersion(rocket, members=200, seed=2024, options=FULL)
+        assert np.array_equal(fast.status.values, full.status.values), path.parent.name
+        a, b = statistics(full)["bodies"]["rocket"], statistics(fast)["bodies"]["rocket"]
+        rms = np.hypot(a["std_north_m"], a["std_east_m"])
+        shift = np.hypot(b["mean_north_m"] - a["mean_north_m"],
+                         b["mean_east_m"] - a["mean_east_m"])
+        apart = np.hypot(fast.impact_north - full.impact_north,
+                         fast.impact_east - full.impact_east)
+        assert shift < 0.1 * rms, (path.parent.name, shift, rms)
+        assert float(np.percentile(apart, 95)) < 0.15 * rms, path.parent.name
+        checked += 1
+    assert checked >= 14
 
 
 def test_the_members_record_the_model_and_its_check(both):
@@ -62,7 +90,7 @@ def test_the_members_record_the_model_and_its_check(both):
     assert fast.trim_time.attrs["units"] == "s"
     assert fast.attrs["fast_model_check_members"] == 12
     assert fast.attrs["fast_model_check_trimmed"] == 12
-    assert 0.0 < fast.attrs["fast_model_check_worst_impact_distance_m"] < 300.0
+    assert 0.0 < fast.attrs["fast_model_check_worst_impact_distance_m"] < 100.0
     assert fast.attrs["fast_model_check_worst_difference"] < 2e-3
     assert not any(key.startswith("fast_model_check") for key in full.attrs)
     model = statistics(fast)["model"]
@@ -83,3 +111,26 @@ def test_the_command_says_which_model_flew_the_members(capsys):
     assert main([*argv, "--json"]) == 0
     stats = json.loads(capsys.readouterr().out)
     assert stats["model"]["name"] == "fast" and stats["model"]["check"]["trimmed"] == 12
+
+
+def test_the_6dof_flies_the_apogee_of_a_ballistic_fall():
+    # A member's phases: the 6-DOF to burnout (its misaligned thrust), trimmed, the 6-DOF from
+    # where the body stops following its velocity over the apogee, trimmed again once settled
+    # on the way down (measured on member 0: 69, 8, 43 and 6 steps).
+    from apogee.core import layout as L
+    from apogee.inputs.dispersion import DispersionSpec
+    from apogee.simulation.simulate import fly_recorded
+    from apogee.sweep.sample import MemberGrid
+
+    rocket = read_rocket(PROMETHEUS).replace(wind=WIND)
+    params, bank = MemberGrid(rocket, DispersionSpec.typical_values(), 1, 2024).params_of(
+        np.arange(1))
+    summary, (t, h, _, _, phase) = fly_recorded(params[0], bank,
+                                                SolverOptions(until="impact", model="fast"))
+    trimmed = (phase & L.PH_TRIMMED) != 0
+    runs = np.split(trimmed, np.flatnonzero(np.diff(trimmed.astype(int))) + 1)
+    assert [bool(r[0]) for r in runs] == [False, True, False, True]
+    rigid = np.flatnonzero(~trimmed)
+    rigid = rigid[rigid > np.flatnonzero(trimmed)[0]]  # the 6-DOF's second part
+    assert t[rigid[0]] < summary[L.TIME_TO_APOGEE] < t[rigid[-1]] + h[rigid[-1]]
+    assert summary[L.TRIM_TIME] == t[np.flatnonzero(trimmed)[0]]  # the first switch

@@ -104,9 +104,10 @@ def test_the_full_6dof_never_switches_and_the_paper_vehicle_never_trims():
 
 
 def test_flying_to_impact_the_fast_model_lands_where_the_6dof_does():
-    # To impact the trimmed point mass flies on past the apogee to the ground (no canopy on
-    # these designs: a ballistic fall). Measured: within 1.4 % of the range (19 m of
-    # 1.36 km; 68 m of 72 km) at a twentieth of the steps.
+    # To impact (no canopy on these designs: a ballistic fall) the 6-DOF takes the body back
+    # where it stops following its velocity, near the apogee, and the trimmed point mass once
+    # more when it has settled on the way down. Measured: within 0.84 % of the range (11 m of
+    # 1.36 km; 78 m of 72 km) at a seventh of the steps.
     params, bank = predicted_rows()
     full = run_kernel(params, bank, FULL.replace(until="impact"))
     fast = run_kernel(params, bank, FAST.replace(until="impact"))

@@ -66,7 +66,8 @@ Q_TIME = 25        # [s] when the dynamic pressure is largest (the running maxim
 Q_MACH = 26        # [1] the Mach number there
 ROLL_MEMORY = 27   # 3 slots: time, |p| / omega_n at the last point, q of the kept resonance
 TRIMMABLE = 30     # the fast model may take the flight on once its attitude settles (core/trim)
-N_RUNNING = 31
+RETRIM = 31        # the 6-DOF took a trimmed flight back: the fast model may again past the apogee
+N_RUNNING = 32
 
 NO_PHASE = 0       # no phase bit set: a free 6-DOF flight after burnout
 
@@ -190,8 +191,16 @@ def ascent_step(run, y, prm, bank, opts, atol, out, counts, k, kl, ytmp, ynew, y
     if finish(run, event, y, prm, out):
         return OK, n_rec, True
     if point_masses is not None:
-        if run[TRIMMABLE] != 0.0 and trim.settled(t, y, prm, bank, int(run[PHASE])):
+        phase = int(run[PHASE])
+        if run[RETRIM] != 0.0 and run[CONFIRMED] != 0.0:  # past the apogee: settled again
+            run[TRIMMABLE], run[RETRIM] = 1.0, 0.0
+        if run[TRIMMABLE] != 0.0 and trim.settled(t, y, prm, bank, phase):
             take_trimmed(run, y, prm, bank, out, k, point_masses)
+        elif (phase & PH_TRIMMED and run[TO_IMPACT] != 0.0
+              and not trim.trimmed_follows(t, y, prm, bank, phase)):
+            take_rigid(run, y, prm, bank, opts, k, point_masses)
+            run[STEP] = min(h, 0.1)
+            return OK, n_rec, False
     # After a Mach node the next step grows from the accepted one (its error is err), not
     # from the part of it before the node, which may be arbitrarily short.
     run[STEP] = (accepted if node == node else h) * integrator.growth(err)
@@ -449,7 +458,27 @@ def take_trimmed(run, y, prm, bank, out, k, point_masses):
     run[PHASE] = phase
     run[TRIMMABLE] = 0.0
     run[LIFT_FREE] = 1.0
-    out[TRIM_TIME] = t
+    if math.isnan(out[TRIM_TIME]):  # the first switch (a flight to impact may switch again)
+        out[TRIM_TIME] = t
+    run[ACC_START] = integrator.norm(derivatives(t, y, prm, bank, phase, k[0], point_masses))
+    start = maxima.figures(y, prm, bank)
+    for i in range(4):
+        run[START + i] = start[i]
+
+
+@kernel(inline="always")
+def take_rigid(run, y, prm, bank, opts, k, point_masses):
+    """Flying to impact, the full 6-DOF takes a trimmed flight back where its body stops
+    following its velocity (``run[TIME]``; ``k[0]`` = the trimmed flight's f there, and after,
+    the 6-DOF's): the body along its air-relative velocity and turning with it
+    (:func:`apogee.core.trim.to_rigid`). Past the apogee, once settled again, the fast model may
+    take it on once more (:func:`ascent_step`)."""
+    t = run[TIME]
+    trim.to_rigid(y, prm, bank, k[0, VEL_U], k[0, VEL_V], k[0, VEL_W])
+    phase = int(run[PHASE]) & ~PH_TRIMMED
+    run[PHASE] = phase
+    run[LIFT_FREE] = prm[CNA_TABLE] < 0.0 and prm[LIFT_COEFFICIENT] == 0.0
+    run[RETRIM] = 1.0
     run[ACC_START] = integrator.norm(derivatives(t, y, prm, bank, phase, k[0], point_masses))
     start = maxima.figures(y, prm, bank)
     for i in range(4):

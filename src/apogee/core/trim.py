@@ -17,8 +17,10 @@ it follows changes slowly against: :func:`follows`) and the oscillation's amplit
 sqrt(alpha_t^2 + ((q^2 + r^2) / omega_n^2)), is below :data:`SETTLED_ANGLE`, and only where
 the trimmed flight is the 6-DOF's limit: a normal-force slope (a static margin that restores),
 no lift coefficient, no roll forcing (core/roll.py tracks the roll-pitch resonance in the
-6-DOF), and with a thrust misalignment only after burnout. Flying to impact, the trimmed point
-mass flies on to the ground or to the canopy's deployment (docs/model.md, "To impact").
+6-DOF), and with a thrust misalignment only after burnout. Flying to impact, the 6-DOF takes
+the body back where it stops following its velocity (:func:`trimmed_follows`, near the apogee;
+:func:`to_rigid`), and the trimmed point mass once more where it has settled past the apogee,
+to the ground or to the canopy's deployment (docs/model.md, "To impact").
 """
 
 from __future__ import annotations
@@ -26,17 +28,17 @@ from __future__ import annotations
 import math
 
 from apogee.core import aerodynamics, earth, roll, stability, tables
-from apogee.core.environment import gravity
+from apogee.core.environment import gravity, wind
 from apogee.core.flight_condition import condition, total_angle_of_attack
 from apogee.core.jit import kernel
 from apogee.core.layout import (CNA_SCALE, CNA_TABLE, DIAMETER, EARTH_RADIUS_PAD,
                                 LIFT_COEFFICIENT, PITCH_DAMPING,
                                 MISALIGNMENT, MODEL_FAST, N_STATES, OPT_MODEL,
                                 PH_BURNING, PH_HELD, PH_POINT_MASS, PH_RAIL, PH_TRIMMED, POS_D,
-                                POS_E, POS_N, QUAT_0, RATE_Q, RATE_R, REF_AREA,
+                                POS_E, POS_N, QUAT_0, RATE_P, RATE_Q, RATE_R, REF_AREA,
                                 ROLL_FORCING_TABLE, VEL_U, VEL_V, VEL_W)
 from apogee.core.propulsion import mass, thrust_at_altitude
-from apogee.core.quaternion import rotation_matrix
+from apogee.core.quaternion import from_euler, rotation_matrix
 
 #: [rad/s] the pitch natural frequency above which the attitude follows the air-relative
 #: velocity within a fraction of a second (benchmarks/fast_model.py: 5 rad/s left 0.2 %
@@ -122,6 +124,57 @@ def to_trimmed(y):
     y[QUAT_0] = 1.0
     for i in range(QUAT_0 + 1, N_STATES):
         y[i] = 0.0
+
+
+@kernel()
+def trimmed_follows(t, y, prm, bank, phase):
+    """Whether the trimmed point mass's body still follows its air-relative velocity
+    (:func:`follows`, the test :func:`trim_angle` makes) at time ``t``, state ``y``."""
+    vn, ve, vd, speed, mach, qbar, rho = condition(y, IDENTITY, prm, bank, True)
+    if not speed > 0.0:
+        return False
+    omega = roll.natural_frequency(t, mach, qbar, prm, bank)
+    if omega > SETTLED_FREQUENCY:
+        return True
+    burning = (phase & PH_BURNING) != 0
+    thrust = thrust_at_altitude(t, -y[POS_D], prm, bank) if burning else 0.0
+    drag = qbar * prm[REF_AREA] * aerodynamics.drag_coefficient(mach, burning, prm, bank)
+    return follows(omega, speed, (thrust - drag) / mass(t, prm, bank), gravity(-y[POS_D], prm))
+
+
+@kernel()
+def to_rigid(y, prm, bank, an, ae, ad):
+    """Turn the trimmed point mass's state ``y`` back into a 6-DOF state where its body stops
+    following its velocity: the body axis along the air-relative velocity (no roll; the trim
+    angle, first order in the small ratio :func:`follows` bounds, is left out), the velocity in
+    body axes, and the body turning with its air-relative velocity's direction,
+    omega = v x dv/dt / |v|^2 (``an, ae, ad`` the NED acceleration [m/s^2]; the wind's change
+    along the path from its profile over +-1 m of height)."""
+    vn, ve, vd, speed, _, _, _ = condition(y, IDENTITY, prm, bank, True)
+    heading = math.atan2(ve, vn)
+    pitch = math.atan2(-vd, math.sqrt(vn * vn + ve * ve))
+    q0, q1, q2, q3 = from_euler(heading, pitch, 0.0)
+    rot = rotation_matrix(q0, q1, q2, q3)
+    wn, we, wd = 0.0, 0.0, 0.0
+    if speed > 0.0:
+        altitude = -y[POS_D]
+        up_n, up_e = wind(altitude + 1.0, prm, bank)
+        down_n, down_e = wind(altitude - 1.0, prm, bank)
+        climb = -y[VEL_W]  # [m/s]: the wind seen changes at dW/dh climb
+        an -= 0.5 * (up_n - down_n) * climb
+        ae -= 0.5 * (up_e - down_e) * climb
+        s2 = speed * speed
+        wn = (ve * ad - vd * ae) / s2
+        we = (vd * an - vn * ad) / s2
+        wd = (vn * ae - ve * an) / s2
+    gn, ge, gd = y[VEL_U], y[VEL_V], y[VEL_W]
+    y[VEL_U] = rot[0] * gn + rot[3] * ge + rot[6] * gd
+    y[VEL_V] = rot[1] * gn + rot[4] * ge + rot[7] * gd
+    y[VEL_W] = rot[2] * gn + rot[5] * ge + rot[8] * gd
+    y[QUAT_0], y[QUAT_0 + 1], y[QUAT_0 + 2], y[QUAT_0 + 3] = q0, q1, q2, q3
+    y[RATE_P] = rot[0] * wn + rot[3] * we + rot[6] * wd
+    y[RATE_Q] = rot[1] * wn + rot[4] * we + rot[7] * wd
+    y[RATE_R] = rot[2] * wn + rot[5] * we + rot[8] * wd
 
 
 @kernel()
