@@ -115,9 +115,10 @@ def dispersion(rocket, spec: DispersionSpec | None = None, *, members: int = 100
         on Dask, whatever ``chunk_size``.
     options : SolverOptions, optional
         To impact with the fast model by default (docs/model.md, "The fast model": the
-        6-DOF until burnout and the attitude has settled, then a trimmed point mass; each
-        member's ``trim_time``, and the ``fast_model_check_*`` attributes of a sample flown
-        both ways); ``SolverOptions(until="impact", model="6dof")`` flies the full 6-DOF.
+        6-DOF until burnout and the attitude has settled, then a trimmed point mass, the
+        6-DOF again over the apogee; each member's ``trim_time``, and the
+        ``fast_model_check_*`` attributes of a sample flown both ways);
+        ``SolverOptions(until="impact", model="6dof")`` flies the full 6-DOF.
     store, scheduler, workers, chunk_size, progress, on_chunk
         As for :func:`apogee.sweep.domain.design_domain`.
     """

@@ -338,8 +338,8 @@ def _model_line(model: dict | None) -> str:
     """Which model flew the members and, for the fast model, its check against the 6-DOF."""
     if not model or model["name"] != "fast":
         return "Model     the full 6-DOF for every member"
-    line = (f"Model     fast: the 6-DOF until the attitude settles, then a trimmed point mass; "
-            f"{model['trimmed_members']:,} members taken on")
+    line = (f"Model     fast: the 6-DOF until the attitude settles, then a trimmed point mass "
+            f"(the 6-DOF again over the apogee); {model['trimmed_members']:,} members taken on")
     c = model["check"]
     if c and c["trimmed"]:
         line += (f"\n          check, {c['trimmed']} of {c['members']} sampled members also "

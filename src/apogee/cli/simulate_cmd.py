@@ -281,7 +281,9 @@ def format_summary(result, flutter_limit: float | None = None) -> str:
     lines.extend(_roll_lines(s))
     if math.isfinite(s.trim_time):
         lines.append(f"Model     fast: the full 6-DOF to {s.trim_time:.2f} s, a trimmed point "
-                     "mass after")
+                     "mass after" + ("; the 6-DOF again from where the body stops following "
+                                     "its velocity over the apogee, trimmed once settled"
+                                     if math.isfinite(s.impact_time) else ""))
     lines.append(f"Status    {s.status}: {s.reason}")
     return "\n".join(lines)
 
