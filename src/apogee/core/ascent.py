@@ -70,6 +70,9 @@ RETRIM = 31        # the 6-DOF took a trimmed flight back: the fast model may ag
 N_RUNNING = 32
 
 NO_PHASE = 0       # no phase bit set: a free 6-DOF flight after burnout
+#: [s] the longest first step of the 6-DOF where it takes a trimmed flight back: the trimmed
+#: flight's steps are seconds long, the pitch mode's a fraction of its period.
+RIGID_FIRST_STEP = 0.1
 
 
 @kernel(inline="always")
@@ -198,8 +201,8 @@ def ascent_step(run, y, prm, bank, opts, atol, out, counts, k, kl, ytmp, ynew, y
             take_trimmed(run, y, prm, bank, out, k, point_masses)
         elif (phase & PH_TRIMMED and run[TO_IMPACT] != 0.0
               and not trim.trimmed_follows(t, y, prm, bank, phase)):
-            take_rigid(run, y, prm, bank, opts, k, point_masses)
-            run[STEP] = min(h, 0.1)
+            take_rigid(run, y, prm, bank, k, point_masses)
+            run[STEP] = min(h, RIGID_FIRST_STEP)
             return OK, n_rec, False
     # After a Mach node the next step grows from the accepted one (its error is err), not
     # from the part of it before the node, which may be arbitrarily short.
@@ -467,7 +470,7 @@ def take_trimmed(run, y, prm, bank, out, k, point_masses):
 
 
 @kernel(inline="always")
-def take_rigid(run, y, prm, bank, opts, k, point_masses):
+def take_rigid(run, y, prm, bank, k, point_masses):
     """Flying to impact, the full 6-DOF takes a trimmed flight back where its body stops
     following its velocity (``run[TIME]``; ``k[0]`` = the trimmed flight's f there, and after,
     the 6-DOF's): the body along its air-relative velocity and turning with it

@@ -83,25 +83,35 @@ def follows(omega, speed, along, g):
 def attitude(t, y, prm, bank, phase):
     """``(follows, amplitude)`` of the 6-DOF state ``y`` at time ``t`` in ``phase``: whether
     the body follows its velocity (:func:`follows`; never on the rail, held, already
-    trimmed, or burning with a misaligned thrust) and the pitch oscillation's amplitude sqrt(alpha_t^2 + (q^2 + r^2) / omega_n^2)
-    [rad] (inf where it does not follow)."""
+    trimmed, or burning with a misaligned thrust) and the pitch oscillation's amplitude
+    sqrt(alpha_t^2 + (q^2 + r^2) / omega_n^2) [rad] (inf where it does not follow)."""
     if phase & _NOT_TRIMMABLE:
         return False, math.inf
     if phase & PH_BURNING and prm[MISALIGNMENT] != 0.0:
         return False, math.inf
     rot = rotation_matrix(y[6], y[7], y[8], y[9])
     ua, va, wa, speed, mach, qbar, rho = condition(y, rot, prm, bank, False)
-    omega = roll.natural_frequency(t, mach, qbar, prm, bank)
-    if not omega > SETTLED_FREQUENCY:
-        burning = (phase & PH_BURNING) != 0
-        thrust = thrust_at_altitude(t, -y[POS_D], prm, bank) if burning else 0.0
-        drag = qbar * prm[REF_AREA] * aerodynamics.drag_coefficient(mach, burning, prm, bank)
-        along = (thrust - drag) / mass(t, prm, bank)
-        if not follows(omega, speed, along, gravity(-y[POS_D], prm)):
-            return False, math.inf
+    following, omega = _following(t, y, speed, mach, qbar, prm, bank, phase)
+    if not following:
+        return False, math.inf
     alpha = total_angle_of_attack(ua, va, wa)
     rate2 = (y[RATE_Q] ** 2 + y[RATE_R] ** 2) / (omega * omega)
     return True, math.sqrt(alpha * alpha + rate2)
+
+
+@kernel()
+def _following(t, y, speed, mach, qbar, prm, bank, phase):
+    """``(follows, omega_n)``: :func:`follows` of a flight at time ``t``, state ``y`` (its
+    altitude), airspeed ``speed``, ``mach`` and dynamic pressure ``qbar`` in ``phase``, with
+    its pitch frequency [rad/s]."""
+    omega = roll.natural_frequency(t, mach, qbar, prm, bank)
+    if omega > SETTLED_FREQUENCY:
+        return True, omega
+    burning = (phase & PH_BURNING) != 0
+    thrust = thrust_at_altitude(t, -y[POS_D], prm, bank) if burning else 0.0
+    drag = qbar * prm[REF_AREA] * aerodynamics.drag_coefficient(mach, burning, prm, bank)
+    along = (thrust - drag) / mass(t, prm, bank)
+    return follows(omega, speed, along, gravity(-y[POS_D], prm)), omega
 
 
 @kernel()
@@ -130,16 +140,8 @@ def to_trimmed(y):
 def trimmed_follows(t, y, prm, bank, phase):
     """Whether the trimmed point mass's body still follows its air-relative velocity
     (:func:`follows`, the test :func:`trim_angle` makes) at time ``t``, state ``y``."""
-    vn, ve, vd, speed, mach, qbar, rho = condition(y, IDENTITY, prm, bank, True)
-    if not speed > 0.0:
-        return False
-    omega = roll.natural_frequency(t, mach, qbar, prm, bank)
-    if omega > SETTLED_FREQUENCY:
-        return True
-    burning = (phase & PH_BURNING) != 0
-    thrust = thrust_at_altitude(t, -y[POS_D], prm, bank) if burning else 0.0
-    drag = qbar * prm[REF_AREA] * aerodynamics.drag_coefficient(mach, burning, prm, bank)
-    return follows(omega, speed, (thrust - drag) / mass(t, prm, bank), gravity(-y[POS_D], prm))
+    _, _, _, speed, mach, qbar, _ = condition(y, IDENTITY, prm, bank, True)
+    return speed > 0.0 and _following(t, y, speed, mach, qbar, prm, bank, phase)[0]
 
 
 @kernel()
