@@ -146,14 +146,13 @@ def _model(ds: xr.Dataset, ok: np.ndarray) -> dict:
     point mass took on, and its check on a sample (``fast_model_check_*``, None without)."""
     trim = np.asarray(ds.trim_time.values, float) if "trim_time" in ds else np.full(ok.shape,
                                                                                     np.nan)
-    check = {key[len("fast_model_check_"):]: ds.attrs.get(key) for key in (
-        "fast_model_check_members", "fast_model_check_trimmed",
-        "fast_model_check_median_difference", "fast_model_check_worst_difference",
-        "fast_model_check_median_impact_distance_m", "fast_model_check_worst_impact_distance_m")}
+    prefix = "fast_model_check_"
+    check = {key[len(prefix):]: _number(v) if isinstance(v, float) else v
+             for key, v in ds.attrs.items() if key.startswith(prefix)
+             and key != prefix + "comment"}
     return {"name": ds.attrs.get("solver_model", "6dof"),
             "trimmed_members": int((ok & np.isfinite(trim)).sum()),
-            "check": {k: _number(v) if isinstance(v, float) else v for k, v in check.items()}
-            if ds.attrs.get("fast_model_check_members") is not None else None}
+            "check": check or None}
 
 
 def with_places(ds: xr.Dataset, launch) -> xr.Dataset:

@@ -91,15 +91,29 @@ def running_state(t, y, prm, bank, opts, rail, k, point_masses):
         run[RECOVERY] = run[TO_IMPACT] != 0.0 and (prm[DROGUE_DRAG_AREA] > 0.0
                                                    or prm[MAIN_DRAG_AREA] > 0.0)
         run[TRIMMABLE] = trim.applies(prm, opts)
-    run[LIFT_FREE] = prm[CNA_TABLE] < 0.0 and prm[LIFT_COEFFICIENT] == 0.0
+    run[LIFT_FREE] = lift_free(prm)
     run[KINKED] = events.has_mach_tables(prm, bank)
-    acc = integrator.norm(derivatives(t, y, prm, bank, PH_BURNING | rail, k[0], point_masses))
-    run[MAX_ACC] = acc
+    run[MAX_ACC] = segment_start(run, t, y, prm, bank, PH_BURNING | rail, k, point_masses)
+    return run
+
+
+@kernel(inline="always")
+def lift_free(prm):
+    """No normal force and no lift: the first maximum after burnout is the apogee."""
+    return prm[CNA_TABLE] < 0.0 and prm[LIFT_COEFFICIENT] == 0.0
+
+
+@kernel(inline="always")
+def segment_start(run, t, y, prm, bank, phase, k, point_masses):
+    """Where the flight's equations change at ``t`` (lift-off, the fast model's switch either
+    way): ``k[0]`` = f(t, y) in ``phase``, the acceleration and the in-step maxima's figures
+    start again from there. Returns the acceleration [m/s^2]."""
+    acc = integrator.norm(derivatives(t, y, prm, bank, phase, k[0], point_masses))
     run[ACC_START] = acc
     start = maxima.figures(y, prm, bank)
     for i in range(4):
         run[START + i] = start[i]
-    return run
+    return acc
 
 
 @kernel(inline="always")
@@ -453,8 +467,9 @@ def finish(run, event, y, prm, out):
 @kernel(inline="always")
 def take_trimmed(run, y, prm, bank, out, k, point_masses):
     """The fast model takes the flight on at ``run[TIME]``: the state becomes the trimmed
-    point mass's (``k[0]`` = f there), which stays to the end; with no normal force left the
-    first highest point after burnout is the apogee."""
+    point mass's (``k[0]`` = f there), to the apogee, or flying to impact until the body stops
+    following its velocity (:func:`take_rigid`); with no normal force left the first highest
+    point after burnout is the apogee."""
     t = run[TIME]
     trim.to_trimmed(y)
     phase = int(run[PHASE]) | PH_TRIMMED
@@ -463,10 +478,7 @@ def take_trimmed(run, y, prm, bank, out, k, point_masses):
     run[LIFT_FREE] = 1.0
     if math.isnan(out[TRIM_TIME]):  # the first switch (a flight to impact may switch again)
         out[TRIM_TIME] = t
-    run[ACC_START] = integrator.norm(derivatives(t, y, prm, bank, phase, k[0], point_masses))
-    start = maxima.figures(y, prm, bank)
-    for i in range(4):
-        run[START + i] = start[i]
+    segment_start(run, t, y, prm, bank, phase, k, point_masses)
 
 
 @kernel(inline="always")
@@ -480,12 +492,9 @@ def take_rigid(run, y, prm, bank, k, point_masses):
     trim.to_rigid(y, prm, bank, k[0, VEL_U], k[0, VEL_V], k[0, VEL_W])
     phase = int(run[PHASE]) & ~PH_TRIMMED
     run[PHASE] = phase
-    run[LIFT_FREE] = prm[CNA_TABLE] < 0.0 and prm[LIFT_COEFFICIENT] == 0.0
+    run[LIFT_FREE] = lift_free(prm)
     run[RETRIM] = 1.0
-    run[ACC_START] = integrator.norm(derivatives(t, y, prm, bank, phase, k[0], point_masses))
-    start = maxima.figures(y, prm, bank)
-    for i in range(4):
-        run[START + i] = start[i]
+    segment_start(run, t, y, prm, bank, phase, k, point_masses)
 
 
 @kernel(inline="always")
